@@ -291,7 +291,8 @@ def test_hull_radiation_report_writes_coefficients_and_their_figure(tmp_path):
     from boatsim.geometry.shells import wigley_hull_mesh
 
     wigley_hull_mesh(2.0, 0.2, 0.1, freeboard=0.1, n_x=24, n_z=4).to_file(tmp_path / "wigley.obj")
-    env_cache = {"BOATSIM_CACHE": str(tmp_path / "cache")}
+    # capytaine tabulates its Green function on first use and logs it: the JSON on stdout must stay clean
+    env_cache = {"BOATSIM_CACHE": str(tmp_path / "cache"), "CAPYTAINE_CACHE_DIR": str(tmp_path / "capytaine")}
     result = subprocess.run(
         [sys.executable, "-c", "from boatsim.cli import main; main()", "hull", str(tmp_path / "wigley.obj"),
          "--mass", "20", "--radiation", "--output", str(tmp_path / "out"), "--json"],

@@ -13,6 +13,7 @@ number. Defaults a scenario file leaves to boatsim print as ``note: ...`` lines,
 
 from __future__ import annotations
 
+import logging
 import math
 import sys
 import warnings
@@ -1153,8 +1154,21 @@ def _roux_2004_study(output: Path, hydro: str, *, as_json: bool) -> None:
         Console().print(text)
 
 
+def _log_to_standard_error() -> None:
+    """Send the libraries' log records to standard error, one line each.
+
+    A root logger without handlers lets capytaine's import install one on standard output, whose records
+    (such as its first-use tabulation notice) would then interleave with the JSON the commands print there.
+    """
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(logging.Formatter("%(levelname)s %(name)s: %(message)s"))
+    logging.basicConfig(level=logging.WARNING, handlers=[handler])
+
+
 def main() -> None:
-    """Entry point of the console script: one-line warnings, and signals that clean up before exiting."""
+    """Entry point of the console script: one-line warnings and log records on standard error, and signals
+    that clean up before exiting."""
     warnings.showwarning = _show_warning
+    _log_to_standard_error()
     with signals_raise():
         app()
