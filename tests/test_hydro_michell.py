@@ -137,6 +137,24 @@ def test_lambda_truncation_is_below_1e_4():
     assert abs(wigley_resistance(speed, 40.0) / wigley_resistance(speed, 1e4) - 1) < 1e-4
 
 
+def test_rowing_wave_curve_stops_at_the_waves_the_offset_stations_resolve():
+    """k0 lambda <= pi / dx: the cut leaves the racing speeds exact and removes the unresolved short waves."""
+    from boatsim.rowing.assembly import resolved_lambda_max
+
+    hull = MichellHull.from_mesh(wigley_hull_mesh(8.0, 0.3, 0.12, freeboard=0.1, n_x=48, n_z=8))
+    spacing = float(np.max(np.diff(hull.x)))
+    # no wave resolved below sqrt(g dx / pi); the cut equals lambda = 40 at sqrt(40 g dx / pi)
+    slowest = np.sqrt(FRESH_WATER_15C.gravity * spacing / np.pi)
+    assert resolved_lambda_max(0.99 * slowest, spacing, FRESH_WATER_15C) < 1.0 < resolved_lambda_max(
+        1.01 * slowest, spacing, FRESH_WATER_15C
+    )
+    assert resolved_lambda_max(np.sqrt(40.0) * slowest, spacing, FRESH_WATER_15C) == pytest.approx(40.0)
+    # at 1.5 m/s (Fn 0.17) the cut at lambda ~ 18 moves R by under 1e-3: the tail beyond is short waves
+    cut = resolved_lambda_max(1.5, spacing, FRESH_WATER_15C)
+    full = float(hull.resistance(1.5, FRESH_WATER_15C))
+    assert float(hull.resistance(1.5, FRESH_WATER_15C, lambda_max=cut)) == pytest.approx(full, rel=1e-3)
+
+
 def test_mesh_sampling_of_the_wigley_mesh_converges_to_the_offsets_result():
     speeds = speed_at(np.array([0.3, 0.5]))
     reference = wigley_offsets(401, 81).resistance(speeds, WATER)

@@ -43,6 +43,7 @@ References
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -82,25 +83,32 @@ def _hat_weights(z: np.ndarray, k: np.ndarray, shift: np.ndarray | None = None) 
     closed forms cancel. ``k`` may be negative (the bottom image in finite depth); the exponents stay <= 0
     for the uses in this module, so nothing overflows.
     """
-    k = np.asarray(k, dtype=float)[:, None]
-    shift = np.zeros_like(k) if shift is None else np.asarray(shift, dtype=float)[:, None]
-    a, b = z[:-1][None, :], z[1:][None, :]
-    h = b - a
-    u = k * h
-    small = np.abs(u) < _SERIES_LIMIT
-    u_safe = np.where(small, 1.0, u)
-    k_safe = np.where(small, 1.0, k)
-    at_a = np.exp(k * a + shift)
-    at_b = np.exp(k * b + shift)
-    rising_series = at_a * h * (0.5 + u / 3 + u**2 / 8 + u**3 / 30 + u**4 / 144)
-    falling_series = at_a * h * (0.5 + u / 6 + u**2 / 24 + u**3 / 120 + u**4 / 720)
-    rising_closed = (at_b * (u_safe - 1.0) + at_a) / (k_safe * u_safe)
-    falling_closed = (at_b - at_a * (1.0 + u_safe)) / (k_safe * u_safe)
-    rising = np.where(small, rising_series, rising_closed)
-    falling = np.where(small, falling_series, falling_closed)
-    weights = np.zeros((k.shape[0], len(z)))
-    weights[:, 1:] += rising
-    weights[:, :-1] += falling
+    k = np.ascontiguousarray(k, dtype=float)
+    shift = np.zeros_like(k) if shift is None else np.ascontiguousarray(np.broadcast_to(shift, k.shape), dtype=float)
+    return _hat_weights_compiled(np.ascontiguousarray(z, dtype=float), k, shift)
+
+
+@numba.njit(cache=True, parallel=True)
+def _hat_weights_compiled(z: np.ndarray, k: np.ndarray, shift: np.ndarray) -> np.ndarray:
+    """:func:`_hat_weights` over the wavenumbers in parallel: one exponential per node and waterline."""
+    n_z = z.shape[0]
+    weights = np.zeros((k.shape[0], n_z))
+    for m in numba.prange(k.shape[0]):
+        km = k[m]
+        at_a = math.exp(km * z[0] + shift[m])
+        for i in range(n_z - 1):
+            h = z[i + 1] - z[i]
+            u = km * h
+            at_b = math.exp(km * z[i + 1] + shift[m])
+            if abs(u) < _SERIES_LIMIT:
+                rising = at_a * h * (0.5 + u * (1.0 / 3.0 + u * (1.0 / 8.0 + u * (1.0 / 30.0 + u / 144.0))))
+                falling = at_a * h * (0.5 + u * (1.0 / 6.0 + u * (1.0 / 24.0 + u * (1.0 / 120.0 + u / 720.0))))
+            else:
+                rising = (at_b * (u - 1.0) + at_a) / (km * u)
+                falling = (at_b - at_a * (1.0 + u)) / (km * u)
+            weights[m, i + 1] += rising
+            weights[m, i] += falling
+            at_a = at_b
     return weights
 
 

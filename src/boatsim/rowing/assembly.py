@@ -28,6 +28,7 @@ References
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -164,21 +165,39 @@ def table_accuracy(table: HydrostaticTable | AttitudeTable, hull: HullMesh, wate
     }
 
 
+def resolved_lambda_max(speed: float, station_spacing: float, water: Water) -> float:
+    """Largest lambda = sec(theta) of the steady waves that offsets sampled ``station_spacing`` apart resolve.
+
+    A wave at angle theta to the course has the longitudinal wavenumber k_x = k0 lambda, k0 = g / U^2
+    (Michell 1898; docs/hydrostatics-and-resistance.md, Eq. (13)); the bilinear offsets resolve k_x up to
+    pi / dx, two stations a wavelength. Beyond it the integrand is the sampling's, not the hull's: at 0.1 m/s
+    it would take 0.8 million nodes for a resistance of 5e-7 N. Below the speed sqrt(g dx / pi) (0.35 m/s for
+    the 8.2 m single's 0.04 m stations) no wave is resolved and the result is below 1, meaning none.
+    """
+    k0 = water.gravity / speed**2
+    return math.pi / (station_spacing * k0)
+
+
 def michell_wave_curve(hull: HullMesh, equilibrium: FloatingEquilibrium, water: Water) -> WaveCurve:
     """Wave-resistance coefficient of a hull at its rest attitude from Michell's integral, 0-8 m/s.
 
     The wave resistance is computed once per boat on 81 speeds (0.1 m/s apart) and read by the kernel as C_dw(V)
     on the instantaneous A_Z (the wave term of the mean-resistance law of Formaggia, Miglio, Mola & Montano
     2009; Michell 1898, see :mod:`boatsim.hydro.michell`; docs/hydrostatics-and-resistance.md, Eqs. (11), (13) and
-    (17)).
+    (17)). The integral over the wave directions stops at the waves the sampled offsets resolve, those whose
+    length along the course is at least two station spacings (:func:`resolved_lambda_max`).
     """
-    from boatsim.hydro.michell import MichellHull
+    from boatsim.hydro.michell import DEFAULT_LAMBDA_MAX, MichellHull
 
     thin = MichellHull.from_mesh(hull, heave=equilibrium.heave, pitch=equilibrium.pitch)
     speeds = np.linspace(0.0, MICHELL_TOP_SPEED, 81)
     resistance = np.zeros_like(speeds)
+    station_spacing = float(np.max(np.diff(thin.x)))
     # one speed at a time: each call is a few milliseconds, while one call on all speeds grows much larger arrays
-    resistance[1:] = [float(thin.resistance(speed, water)) for speed in speeds[1:]]
+    for i, speed in enumerate(speeds[1:], start=1):
+        lambda_max = min(DEFAULT_LAMBDA_MAX, resolved_lambda_max(speed, station_spacing, water))
+        if lambda_max > 1.0:
+            resistance[i] = float(thin.resistance(speed, water, lambda_max=lambda_max))
     return WaveCurve.from_resistance(
         speeds,
         resistance,
