@@ -294,18 +294,18 @@ def test_fast_wave_part_hessian_against_the_reference(near_field_tables_built):
 def test_near_field_hessian_contraction_is_the_chebyshev_tensor_sum(near_field_tables_built):
     # the ten-component contraction of the doublet panels equals the triple Chebyshev sum it stands for,
     # sum_ijk c_ijk T_i(u_r) T_j(u_theta) T_k(u_psi), and its first four components the gradient path's
-    from boatsim.hydro.kelvin_tables import _contract, _contract_all
+    from boatsim.hydro.kelvin_tables import _contract
 
     table = near_field_tables_built.coefficients[2]
-    n_r, n_t, n_a = table.shape[:3]
+    n_r, n_t, n_a = table.shape[0], table.shape[1], table.shape[3]
     for u_r, u_t, u_a in [(0.3, -0.7, 0.9), (-1.0, 1.0, 0.0)]:
         bases = [np.polynomial.chebyshev.chebvander(u, n - 1)[0] for u, n in ((u_r, n_r), (u_t, n_t), (u_a, n_a))]
         padded = [np.concatenate([b, np.zeros(32 - len(b))]) for b in bases]
-        expected = np.einsum("ijkc,i,j,k->c", table, *bases)
+        expected = np.einsum("ijck,i,j,k->c", table, *bases)
         every, gradient = np.zeros(10), np.zeros(10)
-        _contract_all(table, *padded, every)
+        _contract(table, *padded, 10, every)
         _contract(table, *padded, 4, gradient)
-        scale = np.abs(table).sum(axis=(0, 1, 2))
+        scale = np.abs(table).sum(axis=(0, 1, 3))
         np.testing.assert_allclose(every, expected, rtol=0, atol=1e-13 * scale.max())
         np.testing.assert_allclose(gradient[:4], every[:4], rtol=0, atol=1e-13 * scale.max())
 
@@ -350,7 +350,7 @@ def test_selected_by_name_with_the_same_result(monkeypatch, tmp_path):
 def test_wave_term_on_its_deformed_contour_against_the_real_axis(point):
     # W = 4 int exp(z (1 + t^2)) sin((x + y t) sqrt(1 + t^2)) dt and its gradient, by 16-point Gauss-Legendre
     # on the real axis at 1/8 of a wave per panel (up to 10^5 waves), against the few hundred nodes of the
-    # steepest-descent-like contour: the deformation is exact, so they agree to the quadratures' precision
+    # steepest-descent-like contour: the deformation is exact, so they agree to the truncation's precision
     from boatsim.hydro.kelvin_tables import wave_term
 
     x, y, z = point
@@ -367,5 +367,7 @@ def test_wave_term_on_its_deformed_contour_against_the_real_axis(point):
     expected += [np.sum(amplitude * np.cos(phase) * t * s), np.sum(amplitude * np.sin(phase) * s * s)]
     out = np.zeros(10)
     count = wave_term(x, y, z, 1, out)
-    np.testing.assert_allclose(out[:4], expected, rtol=0, atol=1e-7 * (1 + np.abs(expected).max()))
+    # the contour stops where the integrand falls below exp(-16): a tenth of the 1e-4 budget of G_w, whose
+    # tables take up to 4e-5 of it (measured: at most 3.1e-6, at 300 waves downstream)
+    np.testing.assert_allclose(out[:4], expected, rtol=0, atol=1e-5 * (1 + np.abs(expected).max()))
     assert count < 600

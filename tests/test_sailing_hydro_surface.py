@@ -235,18 +235,21 @@ def test_yacht_hydro_study_writes_everything(tmp_path):
 
 @pytest.mark.slow
 def test_yacht_wave_resistance_converges_with_panel_count():
-    """The First Class 8 upright at 2.5 m/s (Fn 0.30): 240 hull panels (the default), 552 and 992. The
-    far-field wave resistance settles (552 to 992 panels: within 5 %; measured 83.42 and 81.28 N), the default
-    mesh reading about a quarter high (measured 100.5 N, within 35 % of the finest), and the near-field pressure
-    drag closes on it (the gap shrinks with refinement, as it does at first order on the sphere)."""
+    """The First Class 8 upright at 2.5 m/s (Fn 0.30): 240 hull panels (16 x 4), the default 496 (32 x 4), 1504
+    (48 x 8) and 2016 (64 x 8). The far-field wave resistance settles (measured 100.53, 81.28, 80.34 and
+    80.09 N): the default within 3 % of the finest, as PanelSettings states (1.5 %), 16 stations a quarter
+    high; the near-field pressure drag closes on it (the gap shrinks with refinement, as it does at first order
+    on the sphere)."""
     yacht = first_class_8()
     wave, near = [], []
-    for n_stations, n_below in ((16, 4), (24, 6), (32, 8)):
+    for n_stations, n_below in ((16, 4), (32, 4), (48, 8), (64, 8)):
         settings = PanelSettings(n_stations=n_stations, n_below=n_below)
         forces = panel_forces(yacht, 2.5, 0.0, 0.0, SEA_WATER_15C, settings)
         wave.append(forces["wave_resistance"])
         near.append(forces["near_field_resistance"])
-    assert wave[1] == pytest.approx(wave[2], rel=0.05)
-    assert wave[0] == pytest.approx(wave[2], rel=0.35)
+    assert PanelSettings() == PanelSettings(n_stations=32, n_below=4)
+    assert wave[1] == pytest.approx(wave[3], rel=0.03)
+    assert wave[2] == pytest.approx(wave[3], rel=0.01)
+    assert wave[0] > 1.2 * wave[3]
     gaps = [abs(w - n) / w for w, n in zip(wave, near, strict=True)]
-    assert gaps[2] < gaps[0]
+    assert gaps[3] < gaps[0]

@@ -32,8 +32,8 @@ where exp(i g) decays (the sign of g'), by delta(t) = tanh(g'(t) / 4) sqrt(1/4 +
 stationary points of g (the transverse and diverging waves, where the steepest-descent paths of the wave
 term cross the real axis), its height stays below 1/2 at t = 0 and its slope below 1 far away, so that it
 sweeps no singularity and the integrand decays in the sector between the two paths. Along it the integrand
-falls exponentially away from the stationary points and from t = 0: 8-point Gauss-Legendre panels (3 pi of
-phase, a factor e^6 of modulus) march outwards from those points until exp(h) < exp(-23) = 1e-10, a few
+falls exponentially away from the stationary points and from t = 0: 8-point Gauss-Legendre panels (4 pi of
+phase, a factor e^8 of modulus) march outwards from those points until exp(h) < exp(-18) = 1.5e-8, about a
 hundred nodes whatever the number of waves, each one complex exponential and square root, without the
 exponential integral.
 
@@ -41,8 +41,9 @@ Error
 -----
 Relative to the local scale of G (1/r1 + k0 for G_w, 1/r1^2 + k0^2 for its gradient, r1 the distance to
 the source's image), the tables reproduce the reference to about 2e-6 in G_w and 4e-5 in the gradient
-(the fit of the ~1e-7 noise of the reference's own values, near the surface); the wave integral is exact
-to about 1e-8 (against a dense real-axis quadrature).
+(the fit of the ~1e-7 noise of the reference's own values, near the surface); the wave integral agrees with
+a dense real-axis quadrature to 3e-6 of 1 + |W| (300 waves downstream; 1e-8 within a few waves), a tenth of
+the 1e-4 budget or less.
 The test ``test_fast_wave_part_error_map_within_1e_4_of_the_local_scale`` maps the error
 over the First Class 8's panel pairs at 1-6 m/s, near the free surface and along the wake strip under it,
 and fails above 1e-4; downstream near the surface, where the reference's phase-resolved panels accumulate
@@ -126,9 +127,9 @@ class NearFieldTables:
         0: ln R on [low, high]; 1: R_far / R on (0, 1].
     bounds : ndarray, shape (n_zones, 2)
         The zone's variable range.
-    coefficients : ndarray, shape (n_zones, n_R, n_theta, n_psi, 10)
-        Chebyshev coefficients of F, R grad F and R^2 hess F, the components innermost so that one pass over
-        the tensor contracts all of them (stored on disk components first).
+    coefficients : ndarray, shape (n_zones, n_R, n_theta, 10, n_psi)
+        Chebyshev coefficients of F, R grad F and R^2 hess F, psi innermost so that each component's psi
+        sums read contiguous coefficients (stored on disk components first).
     """
 
     settings: TableSettings
@@ -229,66 +230,23 @@ def _chebyshev_basis(u, count, out):
 
 @numba.njit(cache=True, fastmath=True)
 def _contract(table, t_r, t_t, t_a, n_out, out):
-    """out[c] = sum_ijk table[i, j, k, c] T_i(u_r) T_j(u_t) T_k(u_a) for c < n_out.
+    """out[c] = sum_ijk table[i, j, c, k] T_i(u_r) T_j(u_t) T_k(u_a) for c < n_out.
 
-    The value and gradient (n_out <= 4) are summed along psi in four short sums per (R, theta) node, which
-    are independent of each other's so that the processor overlaps them (one long chain of additions would
-    wait on each one's latency); all ten components likewise in :func:`_contract_all`.
+    Each (R, theta) node's psi sums run over contiguous coefficients, one independent sum per component, so
+    that the processor vectorises them and overlaps their latencies; only the components asked for are read
+    (the value and gradient, n_out <= 4, or all ten for the doublet panels' Hessian).
     """
-    n_r, n_t, n_a = table.shape[0], table.shape[1], table.shape[2]
-    if n_out <= 4:
-        a0 = a1 = a2 = a3 = 0.0
-        for i in range(n_r):
-            for j in range(n_t):
-                s0 = s1 = s2 = s3 = 0.0
-                for k in range(n_a):
-                    s0 += t_a[k] * table[i, j, k, 0]
-                    s1 += t_a[k] * table[i, j, k, 1]
-                    s2 += t_a[k] * table[i, j, k, 2]
-                    s3 += t_a[k] * table[i, j, k, 3]
-                w = t_r[i] * t_t[j]
-                a0 += w * s0
-                a1 += w * s1
-                a2 += w * s2
-                a3 += w * s3
-        out[0], out[1], out[2], out[3] = a0, a1, a2, a3
-        return
-    _contract_all(table, t_r, t_t, t_a, out)
-
-
-@numba.njit(cache=True, fastmath=True)
-def _contract_all(table, t_r, t_t, t_a, out):
-    """:func:`_contract` of all ten components: value, gradient and Hessian, in ten independent psi sums."""
-    n_r, n_t, n_a = table.shape[0], table.shape[1], table.shape[2]
-    a0 = a1 = a2 = a3 = a4 = a5 = a6 = a7 = a8 = a9 = 0.0
+    n_r, n_t, n_a = table.shape[0], table.shape[1], table.shape[3]
+    for c in range(n_out):
+        out[c] = 0.0
     for i in range(n_r):
         for j in range(n_t):
-            s0 = s1 = s2 = s3 = s4 = s5 = s6 = s7 = s8 = s9 = 0.0
-            for k in range(n_a):
-                t = t_a[k]
-                s0 += t * table[i, j, k, 0]
-                s1 += t * table[i, j, k, 1]
-                s2 += t * table[i, j, k, 2]
-                s3 += t * table[i, j, k, 3]
-                s4 += t * table[i, j, k, 4]
-                s5 += t * table[i, j, k, 5]
-                s6 += t * table[i, j, k, 6]
-                s7 += t * table[i, j, k, 7]
-                s8 += t * table[i, j, k, 8]
-                s9 += t * table[i, j, k, 9]
             w = t_r[i] * t_t[j]
-            a0 += w * s0
-            a1 += w * s1
-            a2 += w * s2
-            a3 += w * s3
-            a4 += w * s4
-            a5 += w * s5
-            a6 += w * s6
-            a7 += w * s7
-            a8 += w * s8
-            a9 += w * s9
-    out[0], out[1], out[2], out[3], out[4] = a0, a1, a2, a3, a4
-    out[5], out[6], out[7], out[8], out[9] = a5, a6, a7, a8, a9
+            for c in range(n_out):
+                partial = 0.0
+                for k in range(n_a):
+                    partial += t_a[k] * table[i, j, c, k]
+                out[c] += w * partial
 
 
 @numba.njit(cache=True, fastmath=True)
@@ -315,7 +273,7 @@ def near_field(x, y, z, order, kinds, bounds, coefficients, out):
     u_r = (2.0 * variable - low - high) / (high - low)
     u_t = 4.0 * math.acos(min(-z / r, 1.0)) / math.pi - 1.0
     u_a = 4.0 * math.atan2(ay, ax) / math.pi - 1.0
-    n_r, n_t, n_a = coefficients.shape[1], coefficients.shape[2], coefficients.shape[3]
+    n_r, n_t, n_a = coefficients.shape[1], coefficients.shape[2], coefficients.shape[4]
     t_r = np.empty(_MOST_POINTS)
     t_t = np.empty(_MOST_POINTS)
     t_a = np.empty(_MOST_POINTS)
@@ -351,16 +309,17 @@ def build_tables(settings: TableSettings) -> NearFieldTables:
         points = zone_points(int(kind), float(low), float(high), far, settings)
         values = _remainders(np.ascontiguousarray(points.reshape(-1, 3))).reshape(*shape, N_COMPONENTS)
         coefficients[zone] = chebyshev_coefficients(values, (0, 1, 2))
-    return NearFieldTables(settings, kinds, bounds, np.ascontiguousarray(coefficients))
+    return NearFieldTables(settings, kinds, bounds, np.ascontiguousarray(np.moveaxis(coefficients, 4, 3)))
 
 
-WAVE_DECAY_RANGE = 23.0
-"""-Re h beyond which the wave term's integrand, below exp(-23) = 1e-10, is dropped."""
+WAVE_DECAY_RANGE = 18.0
+"""-Re h beyond which the wave term's integrand, below exp(-18) = 1.5e-8, is dropped: at exp(-16) the error
+map's free-surface band at 6 m/s exceeds 1e-4 of the local scale, at exp(-23) a solve costs a third more."""
 
 _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(8)
-_PHASE_PER_PANEL = 3.0 * math.pi
+_PHASE_PER_PANEL = 4.0 * math.pi
 _WIDEST_WAVE_PANEL = 3.0
-_DECAY_PER_PANEL = 6.0
+_DECAY_PER_PANEL = 8.0
 _LIFT_AT_ZERO = 0.5
 """Largest height of the contour over the real axis at t = 0 (the branch points of sqrt(1 + t^2) are at +-i)."""
 _LIFT_SLOPE = 0.5
@@ -390,11 +349,19 @@ def _contour(tau, x, y):
     return complex(tau, delta), complex(1.0, slope), rate, curvature
 
 
+@numba.njit(cache=True, fastmath=True, inline="always")
+def _root(w):
+    """Principal sqrt of w with Re w > 0 (1 + t^2 along the contour), by real arithmetic: no branch cut is near."""
+    modulus = math.sqrt(w.real * w.real + w.imag * w.imag)
+    real = math.sqrt(0.5 * (modulus + w.real))
+    return complex(real, 0.5 * w.imag / real)
+
+
 @numba.njit(cache=True, fastmath=True)
 def _exponent(t, x, y, z):
     """h(t) = z (1 + t^2) + i (x + y t) sqrt(1 + t^2), its derivative, and sqrt(1 + t^2)."""
     s2 = 1.0 + t * t
-    s = cmath.sqrt(s2)
+    s = _root(s2)
     h = z * s2 + 1j * (x + y * t) * s
     dh = 2.0 * z * t + 1j * (y * s + (x + y * t) * t / s)
     return h, dh, s
@@ -402,7 +369,7 @@ def _exponent(t, x, y, z):
 
 @numba.njit(cache=True, fastmath=True)
 def _panel_state(tau, x, y, z):
-    """Panel width at tau (3 pi of the integrand's phase, e^6 of its modulus, at most 3), Re h and Re dh/dtau."""
+    """Panel width at tau (4 pi of the integrand's phase, e^8 of its modulus, at most 3), Re h and Re dh/dtau."""
     t, dt, phase_rate, curvature = _contour(tau, x, y)
     value, dh, _ = _exponent(t, x, y, z)
     rate = dh * dt
@@ -430,7 +397,7 @@ def _add_panel(low, high, x, y, z, order, acc):
     for q in range(_GAUSS_NODES.shape[0]):
         t, dt, _, _ = _contour(middle + half * _GAUSS_NODES[q], x, y)
         s2 = 1.0 + t * t
-        s = cmath.sqrt(s2)
+        s = _root(s2)
         f = half * _GAUSS_WEIGHTS[q] * cmath.exp(z * s2 + 1j * (x + y * t) * s) * dt
         a0 += f
         if order >= 1:
@@ -487,7 +454,7 @@ def wave_term(x, y, z, order, out):
     W = 4 Im int exp(h(t)) dt over the real line, h = z (1 + t^2) + i g(t), moved to the contour of
     :func:`_contour`, along which exp(i g) decays away from the stationary points of g: the integrand is
     summed by 8-point Gauss-Legendre panels from the stationary points outwards until it falls below
-    exp(-23). ``out`` (10,) receives W, dW/d(x, y, z) and d2W/d(xx, yy, zz, xy, xz, yz) up to ``order``;
+    exp(-18). ``out`` (10,) receives W, dW/d(x, y, z) and d2W/d(xx, yy, zz, xy, xz, yz) up to ``order``;
     returns the number of integrand evaluations.
     """
     acc = np.zeros(10, dtype=np.complex128)
@@ -612,7 +579,7 @@ def near_field_tables(
             ) from error
         if stored_key != key:
             raise CacheError(f"Kelvin table file {str(path)!r} does not carry the key {key[:16]}...; delete it")
-        tables = NearFieldTables(settings, kinds, bounds, np.ascontiguousarray(np.moveaxis(coefficients, 1, -1)))
+        tables = NearFieldTables(settings, kinds, bounds, np.ascontiguousarray(np.moveaxis(coefficients, 1, 3)))
     else:
         print(
             f"boatsim: building the Kelvin near-field tables once (about a minute), cached in {path}",
@@ -620,7 +587,7 @@ def near_field_tables(
         )
         tables = build_tables(settings)
         directory.mkdir(parents=True, exist_ok=True)
-        on_disk = np.moveaxis(tables.coefficients, -1, 1)
+        on_disk = np.moveaxis(tables.coefficients, 3, 1)
         buffer = _npz_bytes(key=np.array(key), kinds=tables.kinds, bounds=tables.bounds, coefficients=on_disk)
         write_bytes_atomically(path, buffer)
     _LOADED[memory_key] = tables

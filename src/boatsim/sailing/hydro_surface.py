@@ -137,26 +137,30 @@ class PanelSettings:
 
     Notes
     -----
-    Measured on the First Class 8 upright at 2.5 m/s (Fn 0.30), CPU time of one solve (both threads) on the
-    shared machine, and the far-field wave resistance against the 81.28 N of the finest affordable mesh:
+    Measured on the First Class 8 upright at 2.5 m/s (Fn 0.30), one solve on two idle cores (CPU time of both
+    threads), the far-field wave resistance against the 80.09 N of the finest mesh (64 x 8, 2016 hull panels):
 
-    ======================  ===========  ========  ==========  ===================================
+    ======================  ===========  ========  ==========  =================
     n_stations x n_below    hull panels  R_w [N]   error       CPU per solve [s]
-    ======================  ===========  ========  ==========  ===================================
-    16 x 4 (the default)    240          100.5     +23.6 %     4.7 (12 surface solves: 4.5 each)
-    20 x 5                  380          86.11     +5.9 %      6.6
-    24 x 6                  552          83.42     +2.6 %      11.7
-    32 x 8                  992          81.28     (finest)    24.3
-    ======================  ===========  ========  ==========  ===================================
+    ======================  ===========  ========  ==========  =================
+    16 x 4                  240          100.53    +25.5 %     2.7
+    24 x 4                  368          83.18     +3.9 %      4.1
+    28 x 4                  432          82.22     +2.7 %      4.8
+    32 x 4 (the default)    496          81.28     +1.5 %      5.4
+    40 x 4                  624          80.15     +0.1 %      7.2
+    64 x 4                  1008         78.97     -1.4 %      14.9
+    32 x 8                  992          81.28     +1.5 %      17.0
+    48 x 8                  1504         80.34     +0.3 %      31.5
+    64 x 8                  2016         80.09     (finest)    53.8
+    ======================  ===========  ========  ==========  =================
 
-    The 90 solves of the 105-point reference surface at the default take about 400 s of CPU, some 3.5 minutes
-    on two idle cores (estimated from the CPU time, the machine being shared); at 24 x 6, within 3 % of the
-    finest, about 1050 s, some 9 minutes: hence the default stays the coarser mesh and reads the wave
-    resistance about a quarter high. Refine where the wave resistance itself matters (slow test
-    ``test_yacht_wave_resistance_converges_with_panel_count``).
+    The stations along the hull set the error (16 cosine-spaced stations put about eight on the 4 m wave of
+    2.5 m/s); the intervals below the waterline move it by about 1 %. The 90 solves of the 105-point
+    reference surface at the default take about 490 s of CPU (``benchmarks/bench_wave_resistance.py``).
+    Slow test: ``test_yacht_wave_resistance_converges_with_panel_count``.
     """
 
-    n_stations: int = 16
+    n_stations: int = 32
     n_below: int = 4
     keel_panels: tuple[int, int] = (6, 4)
     rudder_panels: tuple[int, int] = (3, 3)
