@@ -9,17 +9,21 @@ again, and a changed input must. These are checked by the caches' counters and b
 from __future__ import annotations
 
 import dataclasses
+import time
 from pathlib import Path
 
 import pytest
 
+from boatsim.errors import InputError
 from boatsim.io.scenario import load_scenario
 from boatsim.rowing.assembly import rowing_model
 from boatsim.rowing.model_cache import (
     MODEL_CACHE,
     MOTION_CHECK_CACHE,
     STEADY_STROKE_CACHE,
+    ValueCache,
     boatsim_cache_directory,
+    cache_size_limit,
     model_cache_directory,
 )
 from boatsim.rowing.race import race
@@ -97,3 +101,29 @@ def test_cache_directories_follow_boatsim_cache(monkeypatch, tmp_path):
     assert model_cache_directory() == tmp_path / "rowing-models"
     assert MOTION_CHECK_CACHE.directory == tmp_path / "motion-checks"
     assert STEADY_STROKE_CACHE.directory == tmp_path / "steady-strokes"
+
+
+def test_a_cache_directory_over_its_size_limit_drops_its_least_recently_used_files(tmp_path, monkeypatch):
+    # each value's file is 1000 bytes: a limit of 3500 bytes keeps three; a read makes a file the most recent
+    monkeypatch.setenv("BOATSIM_CACHE_MB", str(3500 / 2**20))
+    cache = ValueCache(directory=tmp_path)
+
+    def store(key: str) -> None:
+        cache.get(key, lambda: "x" * 998)  # a JSON string of 998 characters and its two quotes
+        time.sleep(0.05)  # the file system's clock may advance only every few milliseconds
+
+    for key in ("a", "b", "c"):
+        store(key)
+    cache.clear_memory()
+    assert cache.get("a", lambda: pytest.fail("the value is on disk")) == "x" * 998
+    time.sleep(0.05)
+    store("d")
+    assert sorted(path.stem for path in tmp_path.iterdir()) == ["a", "c", "d"]
+    assert sum(path.stat().st_size for path in tmp_path.iterdir()) == 3000
+
+
+@pytest.mark.parametrize("text", ["0", "-5", "lots", "nan"])
+def test_a_cache_size_limit_that_is_not_a_positive_number_is_refused_naming_the_variable(monkeypatch, text):
+    monkeypatch.setenv("BOATSIM_CACHE_MB", text)
+    with pytest.raises(InputError, match="BOATSIM_CACHE_MB"):
+        cache_size_limit()

@@ -11,6 +11,11 @@ recently used first out); on disk each is one pickle file in ``$BOATSIM_CACHE/ro
 ``~/.cache/boatsim/rowing-models``), written atomically, so that a reader sees a complete file or none. An input
 whose content cannot be digested (an object that is neither a dataclass, an array, a number, a string nor a
 container of them) is built without the cache.
+
+A study of thousands of boats would leave thousands of files (a model is about 1 MB): every cache directory is
+kept under a size, :func:`cache_size_limit` (``$BOATSIM_CACHE_MB``, default 2048 MB), by removing its least
+recently used files after each write. A file's modification time is its last use (a read refreshes it), so
+that the files a study keeps reading stay; a file removed while another process wanted it is rebuilt there.
 """
 
 from __future__ import annotations
@@ -18,6 +23,7 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
+import math
 import os
 import pickle
 from collections import OrderedDict
@@ -30,6 +36,7 @@ import numpy as np
 
 from boatsim import __version__
 from boatsim.atomic import write_bytes_atomically
+from boatsim.errors import InputError
 from boatsim.kernel_cache import imported_modules, kernel_fingerprint, package_modules
 
 BUILD_MODULE = "boatsim.rowing.assembly"
@@ -46,6 +53,9 @@ STEADY_STROKE_SUBDIRECTORY = "steady-strokes"
 
 MOTION_CHECK_SUBDIRECTORY = "motion-checks"
 """Directory, beside the models, of the scenario checks' verdicts (:mod:`boatsim.io.model_limits`)."""
+
+DEFAULT_CACHE_MB = 2048.0
+"""Default size limit of each cache directory [MB]."""
 
 
 class UndigestibleInput(TypeError):
@@ -118,6 +128,65 @@ def model_cache_directory() -> Path:
     return boatsim_cache_directory() / CACHE_SUBDIRECTORY
 
 
+def cache_size_limit() -> int:
+    """Largest size of one cache directory [bytes]: ``$BOATSIM_CACHE_MB`` megabytes, default 2048.
+
+    Raises
+    ------
+    InputError
+        If the variable is not a positive number.
+    """
+    text = os.environ.get("BOATSIM_CACHE_MB")
+    if text is None:
+        return int(DEFAULT_CACHE_MB * 2**20)
+    try:
+        megabytes = float(text)
+    except ValueError:
+        megabytes = math.nan
+    if not megabytes > 0.0 or not math.isfinite(megabytes):
+        raise InputError("BOATSIM_CACHE_MB", text, "a positive number of megabytes")
+    return int(megabytes * 2**20)
+
+
+def touch(path: Path) -> None:
+    """Mark a cache file as just used (its modification time), so that pruning keeps it longest."""
+    try:
+        os.utime(path)
+    except OSError:
+        pass
+
+
+def prune(directory: Path, limit: int) -> int:
+    """Remove the least recently used files of ``directory`` until the rest take at most ``limit`` bytes.
+
+    Returns the number of files removed. Files another process removes meanwhile are passed over.
+    """
+    entries = []
+    try:
+        with os.scandir(directory) as listing:
+            for entry in listing:
+                try:
+                    if entry.is_file():
+                        status = entry.stat()
+                        entries.append((status.st_mtime_ns, status.st_size, entry.path))
+                except OSError:
+                    continue
+    except OSError:
+        return 0
+    total = sum(size for _, size, _ in entries)
+    removed = 0
+    for _, size, path in sorted(entries):
+        if total <= limit:
+            break
+        try:
+            os.remove(path)
+        except OSError:
+            continue
+        total -= size
+        removed += 1
+    return removed
+
+
 class ModelCache:
     """Models by content key: a least-recently-used memory of :data:`MEMORY_ENTRIES`, then the disk.
 
@@ -153,8 +222,10 @@ class ModelCache:
             model = build()
             self.builds += 1
             write_bytes_atomically(path, pickle.dumps(model, protocol=pickle.HIGHEST_PROTOCOL))
+            prune(self.directory, cache_size_limit())
         else:
             self.disk_reads += 1
+            touch(path)
         self._memory[key] = model
         while len(self._memory) > MEMORY_ENTRIES:
             self._memory.popitem(last=False)
@@ -217,6 +288,9 @@ class ValueCache:
             value = compute()
             self.computations += 1
             write_bytes_atomically(path, json.dumps(value).encode())
+            prune(self.directory, cache_size_limit())
+        else:
+            touch(path)
         self._memory[key] = value
         return value
 
