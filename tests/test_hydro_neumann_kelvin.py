@@ -226,8 +226,9 @@ def test_submerged_wigley_wave_resistance_converges_with_a_bounded_condition_num
     0.9 % below it); 3.676, 4.275, 4.415 (Fn 0.5: order 2.10, Richardson 4.457, 0.9 % below). The condition
     number, 24-30, 43-54 and 100-123, about doubles per refinement, like 1 / h. Piercing the surface (with
     the waterline integral) the same series diverges: Fn 0.4 reads 1.616, 1.392, 3.160 and Fn 0.5 3.21, 4.01,
-    13.4, the condition number rising 30-fold per refinement (to 3.5e4): the waterline panels' collocation
-    points approach the surface, where the source and its image cancel and G_w is logarithmically singular."""
+    13.4, the condition number at Fn 0.4 rising from 45 to 252 to 1.6e4 (without the waterline integral 110,
+    860, 8.2e3; with a rigid lid 16, 33, 72): the piercing row's collocation points approach the surface,
+    where G_w is logarithmically singular and its panel integral is a centroid quadrature."""
     area = wigley_wetted_area(1.0, 0.1, 0.0625)
     models = [submerged_wigley(n_x, n_z, 0.007) for n_x, n_z in ((8, 2), (16, 4), (32, 8))]
     for froude in (0.3, 0.4, 0.5):
