@@ -421,7 +421,7 @@ def _add_panel(low, high, x, y, z, order, acc):
 
 @numba.njit(cache=True, fastmath=True)
 def _march(start, end, x, y, z, order, acc):
-    """Panels from start towards end (either direction), stopping once Re h < -23 and falling.
+    """Panels from start towards end (either direction), stopping once Re h < -WAVE_DECAY_RANGE and falling.
 
     A panel is as wide as the narrowest of the widths at its start, middle and end (:func:`_panel_state`);
     the state at its end, the next panel's start, serves both the next width and the stopping test.
