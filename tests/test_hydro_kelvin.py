@@ -367,7 +367,7 @@ def test_wave_term_on_its_deformed_contour_against_the_real_axis(point):
     expected += [np.sum(amplitude * np.cos(phase) * t * s), np.sum(amplitude * np.sin(phase) * s * s)]
     out = np.zeros(10)
     count = wave_term(x, y, z, 1, out)
-    # the contour stops where the integrand falls below exp(-16): a tenth of the 1e-4 budget of G_w, whose
+    # the contour stops where the integrand falls below exp(-18): a tenth of the 1e-4 budget of G_w, whose
     # tables take up to 4e-5 of it (measured: at most 3.1e-6, at 300 waves downstream)
     np.testing.assert_allclose(out[:4], expected, rtol=0, atol=1e-5 * (1 + np.abs(expected).max()))
     assert count < 600

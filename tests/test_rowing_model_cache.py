@@ -127,3 +127,17 @@ def test_a_cache_size_limit_that_is_not_a_positive_number_is_refused_naming_the_
     monkeypatch.setenv("BOATSIM_CACHE_MB", text)
     with pytest.raises(InputError, match="BOATSIM_CACHE_MB"):
         cache_size_limit()
+
+
+def test_a_cache_under_its_size_limit_lists_its_directory_once_not_at_every_write(tmp_path, monkeypatch):
+    # listing thousands of files costs more than a steady stroke: the budget counts this process's writes
+    import boatsim.rowing.model_cache as model_cache
+
+    listings = []
+    real_prune = model_cache.prune
+    monkeypatch.setattr(model_cache, "prune", lambda *args: listings.append(args) or real_prune(*args))
+    cache = ValueCache(directory=tmp_path)
+    for key in range(10):
+        cache.get(str(key), lambda key=key: key)
+    assert len(listings) == 1
+    assert len(list(tmp_path.iterdir())) == 10

@@ -169,7 +169,7 @@ def resolved_lambda_max(speed: float, station_spacing: float, water: Water) -> f
     """Largest lambda = sec(theta) of the steady waves that offsets sampled ``station_spacing`` apart resolve.
 
     A wave at angle theta to the course has the longitudinal wavenumber k_x = k0 lambda, k0 = g / U^2
-    (Michell 1898; docs/hydrostatics-and-resistance.md, Eq. (13)); the bilinear offsets resolve k_x up to
+    (Michell 1898; docs/hydrostatics-and-resistance.md, Eqs. (17)-(18)); the bilinear offsets resolve k_x up to
     pi / dx, two stations a wavelength. Beyond it the integrand is the sampling's, not the hull's: at 0.1 m/s
     it would take 0.8 million nodes for a resistance of 5e-7 N. Below the speed sqrt(g dx / pi) (0.35 m/s for
     the 8.2 m single's 0.04 m stations) no wave is resolved and the result is below 1, meaning none.

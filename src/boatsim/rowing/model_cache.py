@@ -14,8 +14,9 @@ container of them) is built without the cache.
 
 A study of thousands of boats would leave thousands of files (a model is about 1 MB): every cache directory is
 kept under a size, :func:`cache_size_limit` (``$BOATSIM_CACHE_MB``, default 2048 MB), by removing its least
-recently used files after each write. A file's modification time is its last use (a read refreshes it), so
-that the files a study keeps reading stay; a file removed while another process wanted it is rebuilt there.
+recently used files when a write would take it over (:class:`DirectoryBudget`). A file's modification time is
+its last use (a read refreshes it), so that the files a study keeps reading stay; a file removed while another
+process wanted it is rebuilt there.
 """
 
 from __future__ import annotations
@@ -156,11 +157,8 @@ def touch(path: Path) -> None:
         pass
 
 
-def prune(directory: Path, limit: int) -> int:
-    """Remove the least recently used files of ``directory`` until the rest take at most ``limit`` bytes.
-
-    Returns the number of files removed. Files another process removes meanwhile are passed over.
-    """
+def _listing(directory: Path) -> list[tuple[int, int, str]]:
+    """(modification time [ns], size [bytes], path) of every file in ``directory``; none if it is unreadable."""
     entries = []
     try:
         with os.scandir(directory) as listing:
@@ -172,9 +170,17 @@ def prune(directory: Path, limit: int) -> int:
                 except OSError:
                     continue
     except OSError:
-        return 0
+        return []
+    return entries
+
+
+def prune(directory: Path, limit: int) -> int:
+    """Remove the least recently used files of ``directory`` until the rest take at most ``limit`` bytes.
+
+    Returns the size the remaining files take [bytes]. Files another process removes meanwhile are passed over.
+    """
+    entries = _listing(directory)
     total = sum(size for _, size, _ in entries)
-    removed = 0
     for _, size, path in sorted(entries):
         if total <= limit:
             break
@@ -183,8 +189,32 @@ def prune(directory: Path, limit: int) -> int:
         except OSError:
             continue
         total -= size
-        removed += 1
-    return removed
+    return total
+
+
+class DirectoryBudget:
+    """Keeps one cache directory under :func:`cache_size_limit` without listing it at every write.
+
+    The directory is listed (and pruned) at the first write and whenever the size known from that listing
+    plus this process's writes since would exceed the limit, or after :data:`RECOUNT_WRITES` writes, since
+    other processes write there too. Listing 9000 small files takes about 0.1 s, more than a steady stroke.
+    """
+
+    RECOUNT_WRITES = 256
+
+    def __init__(self) -> None:
+        self._known: int | None = None
+        self._writes = 0
+
+    def wrote(self, directory: Path, size: int) -> None:
+        """Account for a file of ``size`` bytes just written to ``directory``; prune it when due."""
+        limit = cache_size_limit()
+        self._writes += 1
+        if self._known is None or self._known + size > limit or self._writes >= self.RECOUNT_WRITES:
+            self._known = prune(directory, limit)
+            self._writes = 0
+        else:
+            self._known += size
 
 
 class ModelCache:
@@ -199,6 +229,7 @@ class ModelCache:
     def __init__(self, directory: Path | None = None) -> None:
         self._directory = directory
         self._memory: OrderedDict[str, object] = OrderedDict()
+        self._budget = DirectoryBudget()
         self.builds = 0
         self.disk_reads = 0
 
@@ -221,8 +252,9 @@ class ModelCache:
         if model is None:
             model = build()
             self.builds += 1
-            write_bytes_atomically(path, pickle.dumps(model, protocol=pickle.HIGHEST_PROTOCOL))
-            prune(self.directory, cache_size_limit())
+            data = pickle.dumps(model, protocol=pickle.HIGHEST_PROTOCOL)
+            write_bytes_atomically(path, data)
+            self._budget.wrote(self.directory, len(data))
         else:
             self.disk_reads += 1
             touch(path)
@@ -267,6 +299,7 @@ class ValueCache:
         self._directory = directory
         self._subdirectory = subdirectory
         self._memory: dict[str, object] = {}
+        self._budget = DirectoryBudget()
         self.computations = 0
 
     @property
@@ -287,8 +320,9 @@ class ValueCache:
         if value is None:
             value = compute()
             self.computations += 1
-            write_bytes_atomically(path, json.dumps(value).encode())
-            prune(self.directory, cache_size_limit())
+            data = json.dumps(value).encode()
+            write_bytes_atomically(path, data)
+            self._budget.wrote(self.directory, len(data))
         else:
             touch(path)
         self._memory[key] = value

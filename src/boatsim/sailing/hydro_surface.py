@@ -156,7 +156,8 @@ class PanelSettings:
 
     The stations along the hull set the error (16 cosine-spaced stations put about eight on the 4 m wave of
     2.5 m/s); the intervals below the waterline move it by about 1 %. The 90 solves of the 105-point
-    reference surface at the default take about 490 s of CPU (``benchmarks/bench_wave_resistance.py``).
+    reference surface at the default take 288 s on two idle cores, 572 s of CPU
+    (``benchmarks/bench_wave_resistance.py``).
     Slow test: ``test_yacht_wave_resistance_converges_with_panel_count``.
     """
 
